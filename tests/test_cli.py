@@ -28,6 +28,8 @@ def test_demo_writes_results(tmp_path):
     assert r.exit_code == 0, r.output
     assert (tmp_path / "s175_hydrostatics.json").is_file()
     assert (tmp_path / "s175_body_plan.png").is_file()
+    for name in ("midship_beam", "midship_head", "forebody_head"):
+        assert (tmp_path / f"s175_pressure_{name}.png").is_file()
 
 
 @pytest.mark.parametrize(

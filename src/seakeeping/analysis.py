@@ -123,8 +123,10 @@ def build_problem(
     section_method: str = "frank",
     n_stations: int | None = 31,
     end_terms: bool = True,
+    body_operator: bool = False,
 ) -> StripProblem:
-    """Assemble the strip-theory problem (see ``solve`` for the arguments)."""
+    """Assemble the strip-theory problem (see ``solve`` for the arguments); ``body_operator``
+    keeps the Frank body operator in the database (for the diffraction pressures)."""
     if theory not in THEORIES:
         raise InputError("theory", f"unknown theory {theory!r}; choose one of {THEORIES}")
     if section_method not in METHODS:
@@ -144,7 +146,8 @@ def build_problem(
 
     x, sections = ship.sections(n_stations)
     grid = np.geomspace(np.abs(w_eff).min(), np.abs(w_eff).max() * 1.001 + 1e-9, N_GRID)
-    db = SectionDatabase.build(x, sections, grid, section_method, rho=rho, g=g)
+    db = SectionDatabase.build(x, sections, grid, section_method, rho=rho, g=g,
+                               operator=body_operator)
     a, b = db.at(np.abs(w_eff))  # (n_x, nU, nmu, nw, 3, 3)
 
     A, B = global_radiation(x, a, b, Uc, w_eff, theory, end_terms)
@@ -403,13 +406,15 @@ def write_fe_loads_csv(loads: xr.Dataset, path: str) -> None:
 def pressures(
     ship: Ship, omega: np.ndarray, heading: np.ndarray, speed: np.ndarray, **options: object
 ) -> xr.Dataset:
-    """Incident, radiation and hydrostatic pressures on the wetted contours of the stations
-    (``seakeeping.responses.pressure``) for the motions of ``solve``; Frank sections.
+    """Incident, diffraction, radiation, forward-speed and hydrostatic pressures on the wetted
+    contours of the stations (``seakeeping.responses.pressure``) for the motions of
+    ``solve``; Frank sections.
     ``options``: ``theory, n_stations, end_terms, roll_damping, wave_amplitude,
     roll_amplitude``."""
     roll = options.pop("roll_damping", "ikeda")
     wave_amplitude = float(options.pop("wave_amplitude", 1.0))
     roll_amplitude = options.pop("roll_amplitude", None)
-    p = build_problem(ship, omega, heading, speed, section_method="frank", **options)
+    p = build_problem(ship, omega, heading, speed, section_method="frank", body_operator=True,
+                      **options)
     rao, _ = _motions_with_roll_damping(p, roll, wave_amplitude, roll_amplitude)
     return hull_pressures(p, rao)

@@ -232,7 +232,28 @@ def _demo_motions(ship, out: Path):  # noqa: ANN001, ANN202
     paths.append(out / "s175_torsion_along_hull.png")
     load_distribution(res, "torsion", omegas=omega[[8, 16, 24, 32]], heading=120.0,
                       path=paths[-1])
+    paths += _demo_pressures(ship, out)
     return res, paths
+
+
+def _demo_pressures(ship, out: Path) -> list[Path]:  # noqa: ANN001
+    """Pressures around the midship and a forebody section, lambda = L, head seas at 10 kn
+    and beam seas at rest."""
+    import numpy as np
+
+    from .analysis import pressures
+    from .conventions import KNOT
+    from .plots.pressure import pressure_around_section
+
+    omega = np.sqrt(2 * np.pi * ship.g / ship.hull.lpp)
+    ds = pressures(ship, [omega], [90.0, 180.0], [0.0, 10.0 * KNOT])
+    paths = []
+    for x, name, heading, speed in ((0.0, "midship_beam", 90.0, 0.0),
+                                    (0.0, "midship_head", 180.0, 10.0 * KNOT),
+                                    (0.35 * ship.hull.lpp, "forebody_head", 180.0, 10.0 * KNOT)):
+        paths.append(out / f"s175_pressure_{name}.png")
+        pressure_around_section(ds, x, omega, speed, heading, path=paths[-1])
+    return paths
 
 
 def _demo_statistics(ship, res, out: Path) -> list[Path]:  # noqa: ANN001

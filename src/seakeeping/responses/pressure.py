@@ -1,19 +1,34 @@
-"""Linear hydrodynamic pressures on the wetted section contours (Frank panels).
+"""Linear hydrodynamic pressures on the wetted section contours (Frank panels), by STF.
 
 At a point ``(x, y, z)`` of the mean wetted surface, per unit wave amplitude
-(``seakeeping.conventions``; both sides, ``side = +1`` port, ``-1`` starboard)::
+(``seakeeping.conventions``; both sides, ``side = +1`` port, ``-1`` starboard), with the
+Bernoulli operator ``D = i w_e - U d/dx`` of the frame moving at the speed ``U``::
 
     incident     p_I = rho g exp(k z) exp(-i k (x cos mu + y sin mu))
-    radiation    p_R = -rho i w_e sum_j psi_j(y, z) v_j(x)     (STF's U d/dx part omitted)
+    diffraction  p_D = -rho D [phi_D(y, z; x) exp(-i k x cos mu)]
+    radiation    p_R = -rho D sum_j psi_j(y, z; x) v_j(x)
     hydrostatic  p_S = -rho g s_z,   s_z = eta3 + y eta4 - x eta5
 
-with the 2D radiation potentials ``psi_j`` per unit velocity (sway and roll odd in y, heave
-even) and the section velocities ``v_j`` of the motions. Pressures are linear and taken on
-the mean wetted contour up to the calm waterline: the intermittently wetted strip between
-the waterline and the wave surface (a second-order effect) is not represented. STF's
-diffraction force comes from Haskind's relation, so there is no diffraction pressure here:
-integrating ``p_I + p_R + p_S`` gives every sectional force of the strip theory except the
-diffraction "force" ``h_j`` (and the forward-speed d/dx terms).
+``psi_j`` are the 2D radiation potentials per unit normal velocity at the encounter frequency
+(sway and roll odd in y, heave even) and ``v_j`` the section velocities of the motions
+(sway ``i w_e (eta2 + x eta6) - U eta6``, heave ``i w_e (eta3 - x eta5) + U eta5``, roll
+``i w_e eta4``). ``phi_D`` is the 2D diffraction potential (Salvesen, Tuck & Faltinsen 1970,
+section 4): the solution at ``w_e`` of the same Frank problem with the body condition
+``dphi_D/dn = -dphi_0/dn = -i w0 (n_z - i n_y sin mu) exp(k z - i k y sin mu)`` (the
+incident potential ``phi_0 = (i g / w0) exp(kz) exp(-ik(x cos mu + y sin mu))``). By Green's
+theorem its force ``rho i w_e int phi_D n_j dl`` is STF's ``h_j`` (eq. 60, Haskind's form).
+
+``d/dx`` is at a fixed point ``(y, z)`` (``_x_derivative``), from the potentials of
+neighbouring stations. The ``-rho i w_e phi`` parts integrate over the contours to STF's
+sectional radiation and diffraction forces. The ``rho U d/dx phi`` part is the pointwise
+Bernoulli term; STF keep its integral only as the end terms at the transom and the
+``U / (i w)`` terms of the moments (by Tuck's theorem for a stream tangent to the hull) and
+drop the terms of the hull's longitudinal slope, which are of the same order at practical
+slenderness, so at forward speed the integrated pressures differ from STF's forces by them.
+
+Pressures are linear and taken on the mean wetted contour up to the calm waterline: the
+intermittently wetted strip between the waterline and the wave surface (a second-order
+effect) is not represented.
 """
 from __future__ import annotations
 
@@ -22,26 +37,107 @@ import xarray as xr
 
 from ..conventions import ATTRS
 from ..strip.excitation import PanelQuadrature
+from ..strip.radiation import trapezoid_weights
 
 PARITY = np.array([-1.0, 1.0, -1.0])  # sway, heave, roll potentials under y -> -y
+SIDE = np.array([1.0, -1.0])  # port, starboard
+TRANSVERSE_DOF = ("sway", "heave", "roll", "pitch", "yaw")
+
+
+def _panel_geometry(p) -> tuple[np.ndarray, ...]:  # noqa: ANN001 - StripProblem
+    """Midpoints ``y, z`` (port) and unit normals ``n_y, n_z`` (into the fluid), (n_x, P)."""
+    c = p.database.coefficients
+    y = 0.5 * (c.node_y[:, 1:] + c.node_y[:, :-1])
+    z = 0.5 * (c.node_z[:, 1:] + c.node_z[:, :-1])
+    dy, dz = np.diff(c.node_y, axis=1), np.diff(c.node_z, axis=1)
+    length = np.hypot(dy, dz)
+    safe = np.where(length > 0, length, 1.0)
+    return y, z, np.where(length > 0, dz / safe, 0.0), np.where(length > 0, -dy / safe, 0.0)
+
+
+def diffraction_potentials(p) -> tuple[np.ndarray, np.ndarray]:  # noqa: ANN001 - StripProblem
+    """2D diffraction potentials ``phi_D`` at the panel midpoints and their body condition
+    ``dphi_D/dn``, ``(n_x, *C, 2, P)`` (sides port, starboard), without the factor
+    ``exp(-i k x cos mu)``; see the module docstring."""
+    y, z, n_y, n_z = _panel_geometry(p)
+    k = p.k[None, None, None, :, None, None]
+    w0 = p.omega[None, None, None, :, None, None]
+    s = np.sin(np.radians(p.heading))[None, None, :, None, None, None]
+    ys, nys = SIDE[:, None] * y[:, None], SIDE[:, None] * n_y[:, None]  # (n_x, 2, P)
+    ys, nys = ys[:, None, None, None], nys[:, None, None, None]
+    zz, nzz = z[:, None, None, None, None], n_z[:, None, None, None, None]
+    velocity = -1j * w0 * (nzz - 1j * s * nys) * np.exp(k * zz - 1j * k * ys * s)
+    velocity = np.broadcast_to(velocity, (y.shape[0], *p.w_eff.shape, 2, y.shape[1]))
+    return p.database.body_potentials(p.w_eff, velocity), velocity
+
+
+def _girth_interpolation(frac: np.ndarray, at: np.ndarray) -> np.ndarray:
+    """``(P, P)`` matrix taking values at the girth fractions ``frac`` of one contour's
+    midpoints to the fractions ``at`` (linear, held beyond the end midpoints)."""
+    n = frac.size
+    hi = np.clip(np.searchsorted(frac, at), 1, n - 1)
+    span = frac[hi] - frac[hi - 1]
+    t = np.clip((at - frac[hi - 1]) / np.where(span > 0, span, 1.0), 0.0, 1.0)
+    out = np.zeros((at.size, n))
+    rows = np.arange(at.size)
+    out[rows, hi - 1] += 1.0 - t
+    out[rows, hi] += t
+    return out
+
+
+def _x_derivative(p, phi: np.ndarray, dphi_dn: np.ndarray) -> np.ndarray:  # noqa: ANN001
+    """``d phi / d x`` at a fixed point ``(y, z)`` on the contours, ``(n_x, *C, 2, P)``.
+
+    First the derivative along the hull at a fixed girth fraction: central differences of
+    the neighbouring wet stations' values interpolated to each midpoint's fraction of the
+    girth (one-sided at the ends of the wet part). Then less the part that comes from the
+    contour moving with ``x``: ``grad phi . dr/dx`` with ``r = (y, z)`` the point at that
+    fraction, ``grad phi`` from the tangential derivative along the contour and the normal
+    one ``dphi_dn`` (the body condition). Zero at dry stations.
+    """
+    y, z, n_y, n_z = _panel_geometry(p)
+    c = p.database.coefficients
+    lengths = np.hypot(np.diff(c.node_y, axis=1), np.diff(c.node_z, axis=1))
+    s = np.cumsum(lengths, axis=1) - 0.5 * lengths  # arc length at the midpoints
+    wet = np.flatnonzero(p.database.wet)
+    frac = s / np.where(s[:, -1:] > 0, s[:, -1:] + 0.5 * lengths[:, -1:], 1.0)
+    fields = [y, z, phi]
+    d_x = [np.zeros_like(f) for f in fields]
+    for n, i in enumerate(wet):  # geometry-sized work per station; the fields are vectorised
+        lo, hi = wet[max(n - 1, 0)], wet[min(n + 1, wet.size - 1)]
+        to_lo = _girth_interpolation(frac[lo], frac[i])
+        to_hi = _girth_interpolation(frac[hi], frac[i])
+        dx = p.x[hi] - p.x[lo]
+        for f, out in zip(fields, d_x, strict=True):
+            out[i] = (f[hi] @ to_hi.T - f[lo] @ to_lo.T) / dx
+    y_x, z_x, phi_x = d_x
+    along_t = -n_z * y_x + n_y * z_x  # tangent (keel -> waterline) and normal parts of dr/dx
+    along_n = n_y * y_x + n_z * z_x
+    shape = (-1,) + (1,) * (phi.ndim - 3) + (1, y.shape[1])
+    ds = np.concatenate([s[:, 1:2] - s[:, :1], s[:, 2:] - s[:, :-2], s[:, -1:] - s[:, -2:-1]],
+                        axis=1).reshape(shape)
+    dphi = np.concatenate([phi[..., 1:2] - phi[..., :1], phi[..., 2:] - phi[..., :-2],
+                           phi[..., -1:] - phi[..., -2:-1]], axis=-1)
+    phi_s = np.where(ds > 0, dphi / np.where(ds > 0, ds, 1.0), 0.0)
+    return phi_x - phi_s * along_t.reshape(shape) - dphi_dn * along_n.reshape(shape)
 
 
 def hull_pressures(p, rao: np.ndarray) -> xr.Dataset:  # noqa: ANN001 - StripProblem
     """Pressures at the Frank panel midpoints of every station, ``(*C, station, side, panel)``.
 
-    ``p`` must come from ``section_method="frank"``. Variables ``incident``, ``radiation``,
-    ``hydrostatic`` and their sum ``pressure`` [Pa per m of wave amplitude]; coordinates give
-    the panel midpoints (``panel_y`` on the port side, ``panel_z``).
+    ``p`` must come from ``build_problem(..., section_method="frank", body_operator=True)``
+    (as in ``seakeeping.analysis.pressures``). Variables [Pa per m of wave amplitude]:
+    ``incident``, ``diffraction`` and ``radiation`` (their ``-rho i w_e phi`` parts),
+    ``speed_term`` (``rho U d/dx`` of the diffraction and radiation potentials),
+    ``hydrostatic`` and their sum ``pressure``; coordinates give the panel midpoints
+    (``panel_y`` on the port side, ``panel_z``).
     """
     c = p.database.coefficients
-    if c.potential is None or not hasattr(c, "node_y"):
-        raise ValueError("hull pressures need the Frank section method")
+    if getattr(c, "operator", None) is None:
+        raise ValueError("hull pressures need the Frank section method with body_operator=True")
     ship = p.ship
     rho, g = ship.rho, ship.g
-    y = 0.5 * (c.node_y[:, 1:] + c.node_y[:, :-1])  # (n_x, P)
-    z = 0.5 * (c.node_z[:, 1:] + c.node_z[:, :-1])
-    side = np.array([1.0, -1.0])
-    ys = side[:, None, None] * y[None]  # (2, n_x, P)
+    y, z, n_y, n_z = _panel_geometry(p)
     eta = np.moveaxis(rao, -1, 0)
     w = p.w_eff
     U = p.speed[:, None, None]
@@ -49,43 +145,57 @@ def hull_pressures(p, rao: np.ndarray) -> xr.Dataset:  # noqa: ANN001 - StripPro
     v = np.stack([1j * w * (eta[1] + xs * eta[5]) - U * eta[5],
                   1j * w * (eta[2] - xs * eta[4]) + U * eta[4],
                   1j * w * eta[3] + 0 * xs], axis=-1)  # (n_x, *C, 3)
-    pot = p.database.potentials_at(w)  # (n_x, *C, 3, P)
-    phi = np.einsum("x...jp,x...j->x...p", pot, v)  # port side
-    phi_s = np.einsum("x...jp,x...j->x...p", pot * PARITY[:, None], v)  # starboard
-    radiation = -rho * 1j * w[None, ..., None] * np.stack([phi, phi_s])  # (2, n_x, *C, P)
-    k = p.k[None, None, None, :, None]
-    mu = np.radians(p.heading)[None, None, :, None, None]
-    zz, yy = z[:, None, None, None, :], ys[:, :, None, None, None, :]
-    incident = rho * g * np.exp(k * zz) * np.exp(
-        -1j * k * (xs[..., None] * np.cos(mu) + yy * np.sin(mu)))
-    s_z = (eta[2][None, None, ..., None] + yy * eta[3][None, None, ..., None]
-           - xs[None, ..., None] * eta[4][None, None, ..., None])
-    hydrostatic = -rho * g * s_z
-    incident = np.broadcast_to(incident, radiation.shape)
-    dims = ("side", "station", "forward_speed", "heading", "omega", "panel")
-    order = ("forward_speed", "heading", "omega", "station", "side", "panel")
+    pot = p.database.potentials_at(w)  # (n_x, *C, 3, P), port side
+    pot = np.stack([pot, pot * PARITY[:, None]], axis=-2)  # (n_x, *C, 3, 2, P)
+    phi_r = np.einsum("x...jsp,x...j->x...sp", pot, v)
+    normals = np.stack([n_y, n_z, y * n_z - z * n_y], axis=-1)[:, None] * np.stack(
+        [PARITY, np.ones(3)])[None, :, None, :]  # (n_x, 2, P, 3): both sides
+    dphi_r = _x_derivative(p, phi_r, np.einsum("xspj,x...j->x...sp", normals, v))
+    phi_d, dn_d = diffraction_potentials(p)
+    cos_mu = np.cos(np.radians(p.heading))
+    ikc = (1j * p.k[None, None, :] * cos_mu[None, :, None])[..., None, None]
+    phase = p.wave_phase[..., None, None]
+    dphi_d = (_x_derivative(p, phi_d, dn_d) - ikc * phi_d) * phase
+    bern = 1j * w[..., None, None]
+
+    ys = SIDE[None, :, None] * y[:, None]  # (n_x, 2, P)
+    k = p.k[None, None, None, :, None, None]
+    mu = np.radians(p.heading)[None, None, :, None, None, None]
+    incident = rho * g * np.exp(k * z[:, None, None, None, None, :]) * np.exp(
+        -1j * k * (xs[..., None, None] * np.cos(mu) + ys[:, None, None, None] * np.sin(mu)))
+    s_z = (eta[2][..., None, None] + ys[:, None, None, None] * eta[3][..., None, None]
+           - xs[..., None, None] * eta[4][..., None, None])
+    shape = phi_r.shape
+    variables = {
+        "incident": np.broadcast_to(incident, shape),
+        "diffraction": -rho * bern * phi_d * phase,
+        "radiation": -rho * bern * phi_r,
+        "speed_term": rho * U[..., None, None] * (dphi_r + dphi_d),
+        "hydrostatic": np.broadcast_to(-rho * g * s_z, shape),
+    }
+    dims = ("station", "forward_speed", "heading", "omega", "side", "panel")
     ds = xr.Dataset(
-        {"incident": (dims, incident), "radiation": (dims, radiation),
-         "hydrostatic": (dims, hydrostatic)},
+        {name: (dims, value) for name, value in variables.items()},
         coords={"side": ["port", "starboard"], "x": ("station", p.x),
                 "panel_y": (("station", "panel"), y), "panel_z": (("station", "panel"), z),
                 "forward_speed": p.speed, "heading": p.heading, "omega": p.omega},
-        attrs={**ATTRS, "units": "Pa per m of wave amplitude",
-               "diffraction": "not included (STF's diffraction force is from Haskind)"},
-    ).transpose(*order)
-    ds["pressure"] = ds.incident + ds.radiation + ds.hydrostatic
+        attrs={**ATTRS, "units": "Pa per m of wave amplitude", "theory": "stf", "rho": rho,
+               "g": g, "ship": ship.name,
+               "waterline": "linear: on the mean wetted contour up to the calm waterline"},
+    ).transpose("forward_speed", "heading", "omega", "station", "side", "panel")
+    ds["pressure"] = sum(ds[name] for name in variables)
     return ds
 
 
-def integrated_forces(ds: xr.Dataset, p) -> np.ndarray:  # noqa: ANN001 - StripProblem
-    """``-int p n dl`` of ``ds.pressure`` over both sides of each station: the sway, heave
-    and roll forces per unit length ``(*C, n_x, 3)`` (Gauss points between the midpoints)."""
+def integrated_forces(ds: xr.Dataset, p, name: str = "pressure") -> np.ndarray:  # noqa: ANN001
+    """``-int p n dl`` of ``ds[name]`` over both sides of each station: the sway, heave and
+    roll forces per unit length ``(*C, n_x, 3)`` (Gauss points between the midpoints)."""
     c = p.database.coefficients
     quad = PanelQuadrature(c.node_y, c.node_z)
-    pres = ds.pressure.transpose("forward_speed", "heading", "omega", "station", "side",
-                                 "panel").values
+    pres = ds[name].transpose("forward_speed", "heading", "omega", "station", "side",
+                              "panel").values
     at_q = np.einsum("xqp,...xsp->...xsq", quad.interp, pres)  # (*C, n_x, 2, Q)
-    side = np.array([1.0, -1.0])[:, None]
+    side = SIDE[:, None]
     n_y = side * quad.n_y[:, None, :]
     n_z = np.broadcast_to(quad.n_z[:, None, :], n_y.shape)
     yq = side * quad.y[:, None, :]
@@ -93,3 +203,26 @@ def integrated_forces(ds: xr.Dataset, p) -> np.ndarray:  # noqa: ANN001 - StripP
     normals = np.stack([n_y, n_z, n_4], axis=-1)  # (n_x, 2, Q, 3)
     return -np.einsum("...xsq,xsqj,xq->...xj", at_q, normals, quad.weight)
 
+
+def hull_forces(ds: xr.Dataset, p, name: str = "pressure") -> xr.DataArray:  # noqa: ANN001
+    """Global forces of ``ds[name]`` on the hull, ``(*C, dof)`` for sway, heave, roll, pitch
+    and yaw about the origin: the sectional forces of ``integrated_forces`` integrated along
+    the stations (trapezoidal, as the strip theory), ``F5 = -int x f3 dx``,
+    ``F6 = int x f2 dx``.
+
+    Only the transverse normals of the slender hull carry pressure here, so there is no surge
+    force; the strip theory's Froude-Krylov surge force and the pitch and yaw moments of the
+    incident wave's longitudinal pressure gradient (from Gauss's theorem over the section
+    areas, ``seakeeping.strip.excitation.froude_krylov_sections``) are not part of it.
+    """
+    f = integrated_forces(ds, p, name)  # (*C, n_x, 3)
+    w = trapezoid_weights(p.x)[:, None]
+    x = p.x[:, None]
+    total = np.concatenate([np.einsum("x,...xj->...j", w[:, 0], f),
+                            -np.einsum("x,...x->...", (w * x)[:, 0], f[..., 1])[..., None],
+                            np.einsum("x,...x->...", (w * x)[:, 0], f[..., 0])[..., None]],
+                           axis=-1)
+    return xr.DataArray(total, dims=("forward_speed", "heading", "omega", "dof"),
+                        coords={"forward_speed": p.speed, "heading": p.heading,
+                                "omega": p.omega, "dof": list(TRANSVERSE_DOF)},
+                        attrs={**ATTRS, "units": "N, N m per m of wave amplitude"})

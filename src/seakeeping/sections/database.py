@@ -14,6 +14,8 @@ from ..hull.ship import Ship
 from .result import SectionCoefficients
 
 METHODS: tuple[str, ...] = ("frank", "lewis", "close-fit")
+OPERATOR_CHUNK = 64
+"""Frequencies per gathered block of body operators in ``body_potentials``."""
 FRANK_BLOCK = 8
 """Sections per batched Frank solve: bounds the memory of the influence matrices (about
 20 MB per section on a 60-frequency grid) at no cost in speed."""
@@ -46,11 +48,13 @@ def solve_contours(
     method: str = "frank",
     rho: float = RHO_SEA,
     g: float = G,
+    operator: bool = False,
 ) -> SectionCoefficients:
     """Solve the 2D radiation problems of several sections at once (batched in the solver).
 
     Dry or degenerate sections (no area, breadth or draft, e.g. the ends of the hull) are not
-    passed to the solver: their coefficients are zero.
+    passed to the solver: their coefficients are zero. ``operator`` (Frank only) keeps the
+    body operator of ``solve_frank`` for other body conditions (diffraction).
     """
     w = _check_omega(omega)
     if method not in METHODS:
@@ -59,14 +63,17 @@ def solve_contours(
     if not np.any(wet):
         raise InputError("sections", "no section is immersed")
     wet_sections = [s for s, is_wet in zip(sections, wet, strict=True) if is_wet]
-    result = _solve_wet(wet_sections, w, method, rho, g)
+    if operator and method != "frank":
+        raise InputError("method", f"only Frank sections give a body operator, not {method!r}")
+    result = _solve_wet(wet_sections, w, method, rho, g, operator)
     if np.all(wet):
         return result
     return _scatter(result, wet)
 
 
 def _solve_wet(
-    sections: Sequence[Section], w: np.ndarray, method: str, rho: float, g: float
+    sections: Sequence[Section], w: np.ndarray, method: str, rho: float, g: float,
+    operator: bool = False,
 ) -> SectionCoefficients:
     if method == "frank":
         from .frank import solve_frank
@@ -74,7 +81,7 @@ def _solve_wet(
         y, z = wetted_arrays(sections)
         blocks = range(0, len(sections), FRANK_BLOCK)
         return _concatenate([solve_frank(y[i:i + FRANK_BLOCK], z[i:i + FRANK_BLOCK], w,
-                                         rho=rho, g=g) for i in blocks])
+                                         rho=rho, g=g, operator=operator) for i in blocks])
     if method == "close-fit":
         from .multipole import solve_close_fit
 
@@ -189,12 +196,14 @@ class SectionDatabase:
         method: str = "frank",
         rho: float = RHO_SEA,
         g: float = G,
+        operator: bool = False,
     ) -> SectionDatabase:
-        """Solve all ``sections`` (with their waterlines set) on the grid ``omega``."""
+        """Solve all ``sections`` (with their waterlines set) on the grid ``omega``; with
+        ``operator`` (Frank) keep the body operator for ``body_potentials``."""
         w = np.sort(_check_omega(omega))
         if np.any(np.diff(w) <= 0):
             raise InputError("omega", "the frequency grid must not repeat values")
-        coefficients = solve_contours(sections, w, method, rho, g)
+        coefficients = solve_contours(sections, w, method, rho, g, operator)
         return cls(np.asarray(x, float), tuple(sections), coefficients)
 
     @classmethod
@@ -246,3 +255,29 @@ class SectionDatabase:
         pot = (1 - t) * c.potential[:, j] + t * c.potential[:, j + 1]
         pot = np.where((w.ravel() < 0)[None, :, None, None], np.conj(pot), pot)
         return pot.reshape((len(self.sections), *w.shape, *pot.shape[-2:]))
+
+    def body_potentials(self, omega: np.ndarray, normal_velocity: np.ndarray) -> np.ndarray:
+        """Potentials at the control points for a body condition, both sides of the contour.
+
+        ``normal_velocity`` ``(n_sec, *S, 2, P)`` is ``dphi/dn`` (into the fluid) at the port
+        and starboard control points at the frequencies ``omega`` (shape ``S``); returns the
+        potentials in the same shape, from its even and odd parts in y with the body operator
+        interpolated linearly in ``|w|`` (complex conjugate for negative frequencies, as in
+        ``potentials_at``). Needs a database built with ``operator=True``.
+        """
+        q = self.coefficients.operator if hasattr(self.coefficients, "operator") else None
+        if q is None:
+            raise InputError("operator", "build the section database with operator=True")
+        w = np.asarray(omega, dtype=float).ravel()
+        v = normal_velocity.reshape(len(self.sections), w.size, 2, -1)
+        parts = np.stack([v[:, :, 0] + v[:, :, 1], v[:, :, 0] - v[:, :, 1]], axis=2) / 2
+        out = np.empty_like(parts)
+        for start in range(0, w.size, OPERATOR_CHUNK):  # bounds the gathered operators
+            sl = slice(start, start + OPERATOR_CHUNK)
+            j, t = _bracket(self.omega, np.abs(w[sl]))
+            t = t[..., None]
+            op = (1 - t) * q[:, j] + t * q[:, j + 1]  # (n_sec, chunk, 2, P, P)
+            op = np.where((w[sl] < 0)[None, :, None, None, None], np.conj(op), op)
+            out[:, sl] = np.einsum("scpij,scpj->scpi", op, parts[:, sl])
+        phi = np.stack([out[:, :, 0] + out[:, :, 1], out[:, :, 0] - out[:, :, 1]], axis=2)
+        return phi.reshape(normal_velocity.shape)

@@ -62,6 +62,10 @@ class FrankCoefficients(SectionCoefficients):
 
     node_y: np.ndarray | None = None
     node_z: np.ndarray | None = None
+    operator: np.ndarray | None = None
+    """Potential at the control points per unit normal velocity at each control point,
+    ``(n_sec, n_omega, 2, P, P)`` for the even and the odd problem in y (``phi = Q v`` on the
+    port half), when asked for: any body condition, e.g. the diffraction problem's."""
 
 
 @dataclass(frozen=True)
@@ -275,6 +279,7 @@ def solve_frank(
     n_panels: int | None = None,
     remove_irregular: bool = True,
     n_lid: int | None = None,
+    operator: bool = False,
 ) -> FrankCoefficients:
     """Added mass, damping, wave amplitudes and potentials of half contours by Frank's method.
 
@@ -283,7 +288,9 @@ def solve_frank(
     rows may be padded by repeating the last point); ``omega``: (n_omega,) > 0 [rad/s].
     ``n_panels`` (default ``DEFAULT_PANELS``) panels per half contour; ``n_lid`` (default
     ``max(4, n_panels // 4)``) lid panels when ``remove_irregular``. Sections with zero breadth,
-    draft or area get zero coefficients. See the module docstring for the equations.
+    draft or area get zero coefficients. See the module docstring for the equations. With
+    ``operator`` the result also holds the body operator ``Q`` (``FrankCoefficients.operator``)
+    that gives the potential of any normal-velocity distribution.
     """
     y, z = _as_contours(y, z)
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
@@ -341,6 +348,7 @@ def solve_frank(
     sigma_sym = np.linalg.solve(matrix[:, :, 0], rhs_sym[:, None])
     sigma_anti = np.linalg.solve(matrix[:, :, 1], rhs_anti[:, None])
     pot_body, pot_rankine = pot_w[..., :n_panels, :], (pot_r - pot_r1)[:, None]
+    body_operator = _body_operator(matrix, pot_body, pot_rankine, n_extra) if operator else None
     phi_sym = pot_body[:, :, 0] @ sigma_sym + pot_rankine[:, :, 0] @ sigma_sym[..., :n_panels, :]
     phi_anti = pot_body[:, :, 1] @ sigma_anti + pot_rankine[:, :, 1] @ sigma_anti[
         ..., :n_panels, :]  # (n_sec, nK, Nb, 2)
@@ -380,7 +388,23 @@ def solve_frank(
         potential=np.where(mask4, potential, 0.0),
         node_y=panels.node_y,
         node_z=panels.node_z,
+        operator=None if body_operator is None else np.where(
+            mask4[..., None], body_operator * scale[:, None, None, None, None], 0.0),
     )
+
+
+def _body_operator(matrix: np.ndarray, pot_body: np.ndarray, pot_rankine: np.ndarray,
+                   n_extra: int) -> np.ndarray:
+    """``Q`` with ``phi = Q v`` at the body control points for the normal velocity ``v`` there
+    (lid rows homogeneous), per parity: ``(n_sec, nK, 2, P, P)``, nondimensional."""
+    n_panels = pot_body.shape[-2]
+    unit = np.eye(n_panels + n_extra, n_panels)  # lid rows: zero
+    out = np.empty((*matrix.shape[:3], n_panels, n_panels), dtype=complex)
+    for parity in range(2):
+        sigma = np.linalg.solve(matrix[:, :, parity], unit)
+        out[:, :, parity] = (pot_body[:, :, parity] @ sigma
+                             + pot_rankine[:, :, parity] @ sigma[..., :n_panels, :])
+    return out
 
 
 def _rhs(columns: list[np.ndarray], n_extra: int) -> np.ndarray:
