@@ -145,3 +145,26 @@ def test_diffraction_pressure_obeys_the_haskind_newman_far_field_relation():
     assert np.all(np.abs(ratio[:5, :2] - 1) < 0.005)
     assert np.all(np.abs(ratio[:, :2] - 1) < 0.03)
     assert np.all(np.abs(ratio[:, 2] - 1) < 0.015)
+
+
+def test_speed_term_integrates_to_the_end_terms_on_a_prismatic_hull():
+    """On a box (constant section: no longitudinal slope) the pressure ``rho U d/dx phi``
+    integrates to the end terms ``-rho U [int phi n_j dl]`` at the bow and the stern (STF's
+    transom term, and the bow term STF drop for a pointed bow), for the total (radiation and
+    diffraction) potential of the motions, sway, heave and roll: exactly in beam seas, where
+    the differences along the hull telescope; in oblique seas within the trapezoidal rule's
+    error for the incident phase, whose derivative is exact (measured 0.33 %)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", sk.MethodRangeWarning)
+        ship = sk.library.box(100.0, 20.0, 8.0, kg=7.0, radii=(7.0, 25.0, 25.0))
+        p = build_problem(ship, np.array([0.5, 0.8, 1.1]), [90.0, 150.0, 120.0], [4.0],
+                          section_method="frank", body_operator=True)
+        rao, _ = _motions_with_roll_damping(p, None, 1.0, None)
+    ds = hull_pressures(p, rao)
+    bernoulli = -ship.rho * 1j * p.w_eff[..., None, None, None]  # (*C, 1, 1, 1)
+    ds["potential"] = ds.radiation.dims, -(ds.radiation + ds.diffraction).values / bernoulli
+    sectional = integrated_forces(ds, p, "potential")  # int phi n_j dl, (*C, n_x, 3)
+    expected = -ship.rho * 4.0 * (sectional[..., -1, :] - sectional[..., 0, :])
+    ours = hull_forces(ds, p, "speed_term").values[..., :3]
+    assert _worst(ours[:, :1], expected[:, :1]) < 1e-9
+    assert _worst(ours, expected) < 0.01

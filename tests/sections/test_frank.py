@@ -554,3 +554,26 @@ def test_exciting_force_heading_symmetry_and_head_seas():
     assert np.allclose(fk270 + h270, (fk90 + h90) * np.array([-1, 1, -1]), rtol=1e-10)
     fk180, h180 = exciting_forces(c, 180.0, rho=RHO, g=G)
     assert np.allclose((fk180 + h180)[..., [0, 2]], 0, atol=1e-9 * RHO * G)
+
+
+def test_body_operator_gives_the_radiation_potentials_and_is_conjugated_for_negative_w():
+    """``Q n_k`` is the radiation potential of mode k (even Q for heave, odd for sway and
+    roll); the database interpolates ``Q`` like the potentials, conjugated at ``-w``."""
+    from seakeeping.sections.database import SectionDatabase
+
+    theta = np.linspace(-0.5 * np.pi, 0.0, 25)
+    section = Section(np.cos(theta) * 1.2, np.sin(theta) * 0.8 + 0.8, waterline=0.8)
+    c = solve_frank(*section.wetted(), np.array([0.8, 1.5, 2.5]), operator=True)
+    dy, dz = np.diff(c.node_y, axis=1), np.diff(c.node_z, axis=1)
+    length = np.hypot(dy, dz)
+    n_y, n_z = dz / length, -dy / length
+    n_4 = c.panel_y * n_z - c.panel_z * n_y
+    for mode, parity, normal in ((0, 1, n_y), (1, 0, n_z), (2, 1, n_4)):
+        phi = np.einsum("swij,sj->swi", c.operator[:, :, parity], normal)
+        assert np.allclose(phi, c.potential[:, :, mode], rtol=0, atol=1e-12)
+    db = SectionDatabase.build([0.0], [section], [0.8, 1.5, 2.5], operator=True)
+    v = np.stack([n_z, n_z], axis=1)[:, None]  # heave on both sides, (1, 1, 2, P)
+    plus = db.body_potentials(np.array([1.2]), v)
+    minus = db.body_potentials(np.array([-1.2]), v)
+    assert np.allclose(minus, np.conj(plus))
+    assert np.allclose(plus[:, 0, 0], db.potentials_at(np.array([1.2]))[:, 0, 1])

@@ -271,7 +271,7 @@ class SectionDatabase:
         w = np.asarray(omega, dtype=float).ravel()
         v = normal_velocity.reshape(len(self.sections), w.size, 2, -1)
         parts = np.stack([v[:, :, 0] + v[:, :, 1], v[:, :, 0] - v[:, :, 1]], axis=2) / 2
-        out = np.empty_like(parts)
+        out = np.empty(parts.shape, dtype=complex)
         for start in range(0, w.size, OPERATOR_CHUNK):  # bounds the gathered operators
             sl = slice(start, start + OPERATOR_CHUNK)
             j, t = _bracket(self.omega, np.abs(w[sl]))
