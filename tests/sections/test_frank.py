@@ -577,3 +577,44 @@ def test_body_operator_gives_the_radiation_potentials_and_is_conjugated_for_nega
     minus = db.body_potentials(np.array([-1.2]), v)
     assert np.allclose(minus, np.conj(plus))
     assert np.allclose(plus[:, 0, 0], db.potentials_at(np.array([1.2]))[:, 0, 1])
+
+
+def test_submerged_circle_has_equal_heave_and_sway_coefficients():
+    """Ogilvie (1963): a circular cylinder below the free surface has ``a22 = a33`` and
+    ``b22 = b33`` at every frequency; its heave added mass stays finite as ``w -> 0``. The
+    contour ends on the centreplane below the waterline (a bulb), solved without a lid."""
+    radius, depth = 1.0, 2.0
+    theta = np.linspace(-0.5 * np.pi, 0.5 * np.pi, 60)
+    y, z = radius * np.cos(theta), -depth + radius * np.sin(theta)
+    y[[0, -1]] = 0.0
+    w = np.sqrt(9.81 * np.array([0.1, 0.3, 0.5, 0.8, 1.2]) / depth)
+    c = solve_frank(y[None], z[None], w, rho=1025.0)
+    a, b = c.added_mass[0], c.damping[0]
+    mass = 1025.0 * np.pi * radius**2
+    assert np.allclose(a[:, 1, 1], a[:, 0, 0], rtol=3e-3)
+    assert np.allclose(b[:, 1, 1], b[:, 0, 0], rtol=3e-3, atol=1e-3 * mass * w.max())
+    energy = 1025.0 * 9.81**2 * np.abs(c.wave_amplitude[0, :, 1]) ** 2 / w**3
+    assert np.allclose(b[:, 1, 1], energy, rtol=2e-3)
+    assert np.isfinite(c.added_mass_zero[0, 1, 1])
+    assert c.added_mass_zero[0, 1, 1] == pytest.approx(c.added_mass_zero[0, 0, 0], rel=3e-3)
+
+
+def test_a_bulb_section_is_solved_as_a_submerged_section():
+    """A bulb forward of the stem: the half contour closes on the centreplane below the
+    waterline and runs up it (a stem of no thickness). The database cuts it there and solves
+    the submerged circle (its heave added mass and damping as those of the closed circle);
+    the conformal mappings need a waterline breadth and leave it dry."""
+    from seakeeping.sections.database import solve_contours
+
+    theta = np.linspace(-0.5 * np.pi, 0.5 * np.pi, 40)
+    y = np.append(np.cos(theta), 0.0)
+    z = np.append(np.sin(theta) + 1.0, 3.0)  # circle of radius 1, centre 2 m deep; stem above
+    y[[0, -2]] = 0.0
+    bulb = Section(y, z, waterline=3.0)
+    w = np.array([0.8, 1.2, 1.6])
+    c = solve_contours([bulb], w, "frank")
+    closed = solve_frank(y[None, :-1], z[None, :-1] - 3.0, w)
+    assert np.allclose(c.added_mass, closed.added_mass) and np.all(c.added_mass[0, :, 1, 1] > 0)
+    assert np.allclose(c.damping, closed.damping)
+    box = Section(np.array([0.0, 1.0, 1.0]), np.array([0.0, 0.0, 3.0]), waterline=3.0)
+    assert np.all(solve_contours([box, bulb], w, "lewis").added_mass[1] == 0)

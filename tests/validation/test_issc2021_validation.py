@@ -19,31 +19,41 @@ experiment the VBM's sagging peak exceeds the hogging one by a factor 1.34 (run 
 its mean drops by 0.11-0.24 of its amplitude, its second harmonic is 3-5 % of the first;
 pitch has a second harmonic of 3-4 % at lambda/L <= 1 and 10 % at lambda/L >= 1.25.
 
-Results (STF, Frank close-fit sources with STF's diffraction from their potentials; the
-close-fit mapping and Lewis forms use the relative-motion diffraction and are within 2 % of
-them, except heave at lambda/L = 0.75: Lewis +9.0 %), ours / experiment / error:
+Results (STF, Frank close-fit sources with STF's diffraction from their potentials, the two
+bulb stations forward of the stem solved as submerged sections; the close-fit mapping and
+Lewis forms leave those out, use the relative-motion diffraction and are within about 2 %
+of them), ours / experiment / error:
 
 =====  =======  =======================  =======================  ==========================
 run    lambda/L heave_G                  pitch                    VBM
 =====  =======  =======================  =======================  ==========================
-179    1.00     0.174 / 0.164 / +6.2 %   0.493 / 0.426 / +15.6 %  0.0200 / 0.0168 / +18.8 %
-123    0.75     0.211 / 0.188 / +11.8 %  0.189 / 0.170 / +11.4 %  0.0194 / 0.0163 / +18.8 %
-124    1.25     0.386 / 0.372 / +3.8 %   0.665 / 0.624 / +6.6 %   0.0169 / 0.0167 / +1.3 %
-125    1.50     0.548 / 0.564 / -2.8 %   0.775 / 0.770 / +0.7 %   0.0135 / 0.0142 / -4.6 %
-145    1.75     0.658 / 0.669 / -1.7 %   0.845 / 0.847 / -0.2 %   0.0108 / 0.0118 / -8.0 %
+179    1.00     0.179 / 0.164 / +8.8 %   0.495 / 0.426 / +16.2 %  0.0198 / 0.0168 / +17.7 %
+123    0.75     0.209 / 0.188 / +10.8 %  0.193 / 0.170 / +13.6 %  0.0192 / 0.0163 / +17.9 %
+124    1.25     0.388 / 0.372 / +4.5 %   0.666 / 0.624 / +6.8 %   0.0167 / 0.0167 / +0.3 %
+125    1.50     0.550 / 0.564 / -2.5 %   0.776 / 0.770 / +0.8 %   0.0134 / 0.0142 / -5.4 %
+145    1.75     0.659 / 0.669 / -1.5 %   0.845 / 0.847 / -0.2 %   0.0108 / 0.0118 / -8.7 %
 =====  =======  =======================  =======================  ==========================
 
 The misses (pitch and VBM at lambda/L = 1, heave, pitch and VBM at lambda/L = 0.75) are marked as
 expected failures, not tuned away. The ship is right: its volume is the mesh's to 0.1 %,
 its mass table reproduces mass, LCG, KG and radii, and its still-water VBM at the cut is the
-measured one to 0.3 %. The three 2D methods agree, so the sections are not the cause. The
-benchmark's own example (BV's HydroStar++, 3D panels, file ``Example/example_<ID>.dat``)
-gives about 0.0171 (+2 %) and 0.0154 (-6 %) for the VBM and 0.44 (+3 %) and 0.177 (+4 %)
-for pitch at lambda/L = 1 and 0.75 (peak-to-peak over one period): the excess is strip
-theory's in waves of the ship's length and shorter, where the excitation is a small
-difference of contributions along the hull and the 3D flow at the flared bow, the bulb and
-the transom (absent in 2D sections) matters. The VBM gauge's height is not given either
-(the axial force times its lever changes the moment).
+measured one to 0.3 %. The three 2D methods agree, so the sections are not the cause, nor is
+the station count (pitch of run 179: +15.6 / +15.1 / +14.8 % with 31 / 51 / 81 stations).
+
+A linear 3D panel solution on the same mesh (capytaine, 4968 panels, zero speed, surge,
+heave and pitch with our mass and restoring; a one-off diagnostic, not part of the suite)
+locates the excess. Its volume, restoring and Froude-Krylov heave force and pitch moment
+equal ours within 1 %; the differences are strip theory's at lambda ~ L: the pitch
+diffraction moment is smaller than 3D's and lags it by 17-23 deg (so it cancels less of the
+Froude-Krylov moment: |F5| 10349 vs 7622 N m/m at run 179), A55 is 34 % low and B55 24 %
+high (the 3D pitch pressure is not -x times the heave pressure over a hull one wavelength
+long). Linear 3D itself over-predicts pitch, by +10.0 % (run 179) and +9.2 % (run 123), and
+gives 14-30 % less VBM than ours in a like-for-like force balance; so only part of the
+excess is strip theory's, and no linear model meets the pitch figure with margin. The
+benchmark's own HydroStar++ example (``Example/example_<ID>.dat``: 0.44 and 0.0171 at
+lambda/L = 1) is peak-to-peak over one period of a nonlinear record, not a first harmonic.
+The VBM gauge's height is not given either (the axial force times its lever changes the
+moment).
 """
 from __future__ import annotations
 
@@ -68,12 +78,12 @@ LOW_STEEPNESS = ("179", "123", "124", "125", "145")
 METHODS = ("frank", "close-fit", "lewis")
 TOLERANCE = {"heave": 0.10, "pitch": 0.10, "vbm": 0.15}
 STRIP_THEORY_EXCESS = ("strip theory over-predicts in waves of the ship's length and shorter "
-                       "(3D codes do not); see the module docstring")
+                       "(linear 3D flow by +9-10 % in pitch too); see the module docstring")
 MISSES = {
     ("179", "pitch"): METHODS,
     ("179", "vbm"): METHODS,
     ("123", "heave"): ("frank", "close-fit"),
-    ("123", "pitch"): ("frank",),  # STF diffraction from the Frank potentials: +11.4 %
+    ("123", "pitch"): ("frank",),  # STF diffraction from the Frank potentials: +13.6 %
     ("123", "vbm"): METHODS,
 }
 """Figures outside the acceptance, and the methods that miss them."""

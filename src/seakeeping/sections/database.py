@@ -59,7 +59,7 @@ def solve_contours(
     w = _check_omega(omega)
     if method not in METHODS:
         raise InputError("method", f"unknown section method {method!r}; choose one of {METHODS}")
-    wet = np.array([s.area() > 0 and s.beam() > 0 and s.draft() > 0 for s in sections])
+    wet = _immersed(sections, method)
     if not np.any(wet):
         raise InputError("sections", "no section is immersed")
     wet_sections = [s for s, is_wet in zip(sections, wet, strict=True) if is_wet]
@@ -71,6 +71,30 @@ def solve_contours(
     return _scatter(result, wet)
 
 
+def _immersed(sections: Sequence[Section], method: str) -> np.ndarray:
+    """Sections the method solves: immersed with a waterline breadth, or for Frank also
+    submerged ones (a bulb forward of the stem: breadth below the waterline only)."""
+    def breadth(s: Section) -> float:
+        return float(np.max(s.wetted()[0])) if method == "frank" else s.beam()
+
+    return np.array([s.area() > 0 and breadth(s) > 0 and s.draft() > 0 for s in sections])
+
+
+def _cut_at_centreplane(y: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Half contours that come back to the centreplane below the waterline and run up it
+    (a bulb's top closed on the centreplane, the stem above it of no thickness) cut where
+    they reach it: closed submerged sections. Others are returned unchanged."""
+    y, z = y.copy(), z.copy()
+    size = np.maximum(y.max(axis=1), -z.min(axis=1))
+    off = y > 1e-9 * size[:, None]
+    last = y.shape[1] - 1 - np.argmax(off[:, ::-1], axis=1)  # last point off the centreplane
+    for i in np.flatnonzero((last < y.shape[1] - 1) & np.any(off, axis=1)):
+        end = last[i] + 1
+        if z[i, end] < -1e-9 * size[i]:
+            y[i, end:], z[i, end:] = y[i, end], z[i, end]
+    return y, z
+
+
 def _solve_wet(
     sections: Sequence[Section], w: np.ndarray, method: str, rho: float, g: float,
     operator: bool = False,
@@ -78,7 +102,7 @@ def _solve_wet(
     if method == "frank":
         from .frank import solve_frank
 
-        y, z = wetted_arrays(sections)
+        y, z = _cut_at_centreplane(*wetted_arrays(sections))
         blocks = range(0, len(sections), FRANK_BLOCK)
         return _concatenate([solve_frank(y[i:i + FRANK_BLOCK], z[i:i + FRANK_BLOCK], w,
                                          rho=rho, g=g, operator=operator) for i in blocks])
@@ -241,7 +265,7 @@ class SectionDatabase:
     @property
     def wet(self) -> np.ndarray:
         """Which sections were solved (the others are dry and have zero coefficients)."""
-        return np.array([s.area() > 0 and s.beam() > 0 and s.draft() > 0 for s in self.sections])
+        return _immersed(self.sections, self.coefficients.method)
 
     def potentials_at(self, omega: np.ndarray) -> np.ndarray:
         """Radiation potentials per unit velocity at frequencies ``omega`` (any shape ``S``),

@@ -35,7 +35,7 @@ scaled by ``max(B/2, T)`` before solving.
 from __future__ import annotations
 
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
@@ -234,9 +234,11 @@ def _as_contours(y: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     tol = 1e-9 * np.maximum(size, 1e-300)
     if np.any(y < -tol[:, None]):
         raise InputError("y", "negative half-breadth (half contours have y >= 0)")
-    if np.any(np.abs(y[:, 0]) > tol) or np.any(np.abs(z[:, -1]) > tol):
+    ends_ok = (np.abs(z[:, -1]) <= tol) | (np.abs(y[:, -1]) <= tol)
+    if np.any(np.abs(y[:, 0]) > tol) or not np.all(ends_ok):
         raise InputError("y, z", "each contour must run from the keel on the centreplane "
-                         "(y = 0) to the waterline (z = 0), e.g. Section.wetted()")
+                         "(y = 0) to the waterline (z = 0), e.g. Section.wetted(), or back to "
+                         "the centreplane below it (a submerged section, e.g. a bulb)")
     if np.any(z > tol[:, None]):
         raise InputError("z", "points above the waterline (wetted contours have z <= 0)")
     return np.maximum(y, 0.0), np.minimum(z, 0.0)
@@ -244,12 +246,19 @@ def _as_contours(y: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def _degenerate(y: np.ndarray, z: np.ndarray) -> np.ndarray:
     """Sections with (almost) zero breadth, draft or area: their coefficients are zero."""
-    half_beam, draft = y[:, -1], -z.min(axis=1)
+    half_beam, draft = y.max(axis=1), -z.min(axis=1)
     size = np.maximum(half_beam, draft)
     yc, zc = np.append(y, np.zeros((y.shape[0], 1)), 1), np.append(z, np.zeros((y.shape[0], 1)), 1)
     area = 0.5 * np.abs(np.sum(yc[:, :-1] * zc[:, 1:] - yc[:, 1:] * zc[:, :-1], axis=1))
     return (size <= 0.0) | (half_beam <= 1e-6 * size) | (draft <= 1e-6 * size) | (
         area <= 1e-6 * size**2)
+
+
+def submerged_sections(y: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """Which half contours end on the centreplane below the waterline (no waterline breadth:
+    a bulb forward of the stem); they have no irregular frequencies and need no lid."""
+    size = np.maximum(y.max(axis=1), -z.min(axis=1))
+    return (y[:, -1] <= 1e-9 * size) & (z[:, -1] < -1e-9 * size)
 
 
 def _far_field(node_y: np.ndarray, node_z: np.ndarray, kappa: np.ndarray, sigma: np.ndarray,
@@ -305,9 +314,16 @@ def solve_frank(
     if rho <= 0 or g <= 0:
         raise InputError("rho, g", "must be positive")
 
+    submerged = submerged_sections(y, z)
+    if remove_irregular and np.any(submerged):
+        if not np.all(submerged):  # two batches: with and without the lid
+            parts = [solve_frank(y[m], z[m], omega, rho, g, n_panels, lid, n_lid, operator)
+                     for m, lid in ((~submerged, True), (submerged, False))]
+            return _interleave(parts, submerged)
+        remove_irregular = False
     dry = _degenerate(y, z)
     panels = panelize(y, z, n_panels)
-    scale = np.maximum(panels.node_y[:, -1], -panels.node_z.min(axis=1))
+    scale = np.maximum(panels.node_y.max(axis=1), -panels.node_z.min(axis=1))
     scale = np.where(dry, 1.0, scale)
     theta = np.linspace(-0.5 * np.pi, 0.0, n_panels + 1)
     ny = np.where(dry[:, None], np.cos(theta), panels.node_y / scale[:, None])
@@ -361,7 +377,7 @@ def solve_frank(
     amp = kappa[..., None] * np.concatenate([c_anti[..., :1], c_sym, c_anti[..., 1:]], axis=-1)
 
     f_inf = _limit(pot_r - pot_r1, dn_r - dn_r1, normals, length, (0, 1))
-    f_zero = _limit(pot_r + pot_r1, dn_r + dn_r1, normals, length, (1,))
+    f_zero = _limit(pot_r + pot_r1, dn_r + dn_r1, normals, length, (0, 1))
 
     # back to SI: a mode's length power is 1 for roll, 0 for sway and heave
     power = np.array([0.0, 0.0, 1.0])
@@ -371,7 +387,7 @@ def solve_frank(
     damping = rho * omega[None, :, None, None] * np.imag(force) * dims[:, None]
     a_inf = -rho * np.real(f_inf) * dims
     a_zero = -rho * np.real(f_zero) * dims
-    a_zero[:, 1, 1] = np.inf
+    a_zero[:, 1, 1] = np.where(submerged, a_zero[:, 1, 1], np.inf)  # ln w at a waterline
     wave_amplitude = amp * scale[:, None, None] ** power
     potential = np.moveaxis(phi, -1, 2) * scale[:, None, None, None] ** (1.0 + power)[:, None]
     mask4, mask3 = keep[:, None, None, None], keep[:, None, None]
@@ -391,6 +407,19 @@ def solve_frank(
         operator=None if body_operator is None else np.where(
             mask4[..., None], body_operator * scale[:, None, None, None, None], 0.0),
     )
+
+
+def _interleave(parts: list[FrankCoefficients], second: np.ndarray) -> FrankCoefficients:
+    """Two batches' results (``second`` marks the sections of ``parts[1]``) in input order."""
+    first = parts[0]
+    joined = {}
+    for f in fields(first):
+        a, b = getattr(first, f.name), getattr(parts[1], f.name)
+        if isinstance(a, np.ndarray) and f.name != "omega":
+            out = np.empty((second.size, *a.shape[1:]), dtype=np.result_type(a, b))
+            out[~second], out[second] = a, b
+            joined[f.name] = out
+    return replace(first, **joined)
 
 
 def _body_operator(matrix: np.ndarray, pot_body: np.ndarray, pot_rankine: np.ndarray,
