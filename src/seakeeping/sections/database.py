@@ -14,8 +14,6 @@ from ..hull.ship import Ship
 from .result import SectionCoefficients
 
 METHODS: tuple[str, ...] = ("frank", "lewis", "close-fit")
-OPERATOR_CHUNK = 64
-"""Frequencies per gathered block of body operators in ``body_potentials``."""
 FRANK_BLOCK = 8
 """Sections per batched Frank solve: bounds the memory of the influence matrices (about
 20 MB per section on a 60-frequency grid) at no cost in speed."""
@@ -295,13 +293,16 @@ class SectionDatabase:
         w = np.asarray(omega, dtype=float).ravel()
         v = normal_velocity.reshape(len(self.sections), w.size, 2, -1)
         parts = np.stack([v[:, :, 0] + v[:, :, 1], v[:, :, 0] - v[:, :, 1]], axis=2) / 2
-        out = np.empty(parts.shape, dtype=complex)
-        for start in range(0, w.size, OPERATOR_CHUNK):  # bounds the gathered operators
-            sl = slice(start, start + OPERATOR_CHUNK)
-            j, t = _bracket(self.omega, np.abs(w[sl]))
-            t = t[..., None]
-            op = (1 - t) * q[:, j] + t * q[:, j + 1]  # (n_sec, chunk, 2, P, P)
-            op = np.where((w[sl] < 0)[None, :, None, None, None], np.conj(op), op)
-            out[:, sl] = np.einsum("scpij,scpj->scpi", op, parts[:, sl])
+        negative = w < 0  # conj(Q) v = conj(Q conj(v))
+        parts[:, negative] = np.conj(parts[:, negative])
+        j, t = _bracket(self.omega, np.abs(w))
+        t = t.reshape(-1)
+        out = np.zeros(parts.shape, dtype=complex)
+        for node in np.unique(j):  # one batched product per grid interval
+            sel = np.flatnonzero(j == node)
+            for grid, weight in ((node, 1.0 - t[sel]), (node + 1, t[sel])):
+                applied = q[:, grid, None] @ parts[:, sel, :, :, None]  # (n_sec, m, 2, P, 1)
+                out[:, sel] += weight[None, :, None, None] * applied[..., 0]
+        out[:, negative] = np.conj(out[:, negative])
         phi = np.stack([out[:, :, 0] + out[:, :, 1], out[:, :, 0] - out[:, :, 1]], axis=2)
         return phi.reshape(normal_velocity.shape)
