@@ -149,6 +149,9 @@ def build_problem(
     db = SectionDatabase.build(x, sections, grid, section_method, rho=rho, g=g,
                                operator=body_operator)
     a, b = db.at(np.abs(w_eff))  # (n_x, nU, nmu, nw, 3, 3)
+    # reciprocity a24 = a42 (Frank's panels leave ~0.3 %): one value, so the sectional loads
+    # balance the equations of motion, which use one sway-roll coupling for both
+    a, b = 0.5 * (a + np.swapaxes(a, -1, -2)), 0.5 * (b + np.swapaxes(b, -1, -2))
 
     A, B = global_radiation(x, a, b, Uc, w_eff, theory, end_terms)
     A[..., 0, 0] = SURGE_ADDED_MASS_FRACTION * mass[0, 0]
@@ -229,15 +232,20 @@ def solve(
     stochastic linearisation in a sea state (``seakeeping.statistics.linearisation``).
 
     Sectional loads (``seakeeping.responses.loads``) are computed at ``cuts`` [m forward of
-    midship], by default the 21 stations from the AP to the FP; torsion about the waterline,
-    or about ``shear_centre`` [m above the waterline].
+    midship], by default the 21 stations from the AP to the FP and the ends of the hull where
+    it reaches beyond them (there the loads close to the equations of motion: zero); torsion
+    about the waterline, or about ``shear_centre`` [m above the waterline].
     """
     p = build_problem(ship, omega, heading, speed, theory, section_method, n_stations,
                       end_terms)
     rao, damping = _motions_with_roll_damping(p, roll_damping, wave_amplitude, roll_amplitude)
     lpp = ship.hull.lpp
-    cuts = np.linspace(-lpp / 2, lpp / 2, 21) if cuts is None else _validated(cuts, "cuts")
-    loads = sectional_loads(p, rao, np.sort(cuts), shear_centre, damping)
+    if cuts is None:
+        ends = ship.hull.x[[0, -1]]
+        ends = ends[np.abs(ends) > lpp / 2 * (1 + 1e-9)]
+        cuts = np.concatenate([np.linspace(-lpp / 2, lpp / 2, 21), ends])
+    cuts = np.sort(_validated(cuts, "cuts"))
+    loads = sectional_loads(p, rao, cuts, shear_centre, damping)
     ds = _dataset(p, rao)
     ds["added_resistance"] = (("forward_speed", "heading", "omega"), gerritsma_beukelman(p, rao),
                               {"units": "N/m^2 (per zeta_a^2)",
@@ -259,7 +267,7 @@ def solve(
         {"long_name": "force and moment of the part forward of x on the part aft of x",
          "units": "N/m and N m/m per unit wave amplitude",
          "torsion_axis": "waterline" if shear_centre is None else f"z = {shear_centre} m"},
-    )).assign_coords(x=np.sort(cuts), load=list(LOADS))
+    )).assign_coords(x=cuts, load=list(LOADS))
 
 
 def _motions_with_roll_damping(

@@ -104,3 +104,20 @@ def test_fe_load_vectors_are_in_equilibrium(s175, theory, tmp_path):
     path = tmp_path / "fe.csv"
     write_fe_loads_csv(fe, str(path))
     assert path.read_text().count("\n") == 1 + 2 * 2 * 2 * (fe.station.size + fe.mass_strip.size)
+
+
+@pytest.mark.parametrize("theory", ["stf", "osm"])
+def test_default_cuts_close_at_the_ends_of_the_hull(s175, theory):
+    """The default cuts are the 21 stations AP..FP and the hull's ends beyond them (S175's
+    stern reaches 1.66 m aft of the AP): there the loads vanish, Frank sections, every
+    frequency, speed and heading."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", sk.MethodRangeWarning)
+        res = sk.solve(s175, omega_of([0.4, 0.8, 1.2, 3.0]), [0.0, 60.0, 120.0, 180.0],
+                       [0.0, 10.0], theory=theory)
+    x = res.sectional_load.x.values
+    assert x.size == 22 and x[0] == pytest.approx(s175.hull.x[0]) and x[-1] == L / 2
+    amp = np.abs(res.sectional_load)
+    peak = amp.max(["x", "omega", "forward_speed", "heading"])
+    assert float((amp.isel(x=[0, -1]).max(["x", "omega", "forward_speed", "heading"])
+                  / peak).max()) < 1e-9
