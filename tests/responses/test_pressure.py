@@ -13,6 +13,7 @@ from seakeeping.responses.pressure import (
     hull_forces,
     hull_pressures,
     integrated_forces,
+    radiation_potentials,
 )
 from seakeeping.strip.radiation import trapezoid_weights
 
@@ -89,9 +90,17 @@ def test_pressures_integrate_to_the_global_forces_at_zero_speed(problem):
             assert _worst(ours[..., j], expected[0, ..., j + 1]) < 0.01, (name, j)
 
 
-def test_speed_term_vanishes_at_zero_speed_and_head_seas_are_symmetric(problem):
+def test_radiation_body_condition_on_both_sides_gives_the_radiation_potential(problem):
+    """The normal velocity handed to the x-derivative is the one whose potential (by the
+    body operator) is the radiation potential of the motions, port and starboard, in
+    oblique seas at every speed."""
+    p, rao, _ = problem
+    phi, dphi_dn = radiation_potentials(p, rao)
+    assert _worst(p.database.body_potentials(p.w_eff, dphi_dn), phi) < 1e-9
+
+
+def test_head_seas_pressures_are_port_starboard_symmetric(problem):
     p, rao, ds = problem
-    assert float(np.abs(ds.speed_term.sel(forward_speed=0.0)).max()) == 0.0
     head = ds.pressure.sel(heading=180.0)
     port, starboard = head.sel(side="port"), head.sel(side="starboard")
     assert np.allclose(port.values, starboard.values, atol=1e-9 * float(np.abs(port).max()))
@@ -129,12 +138,14 @@ def test_x_derivative_at_a_fixed_point_of_an_analytic_field(field):
 def test_diffraction_pressure_obeys_the_haskind_newman_far_field_relation():
     """A box section in beam seas, fixed: the exciting force of the incident and diffraction
     pressures satisfies ``|X_j|^2 = rho g^2 b_jj / w`` (2D, waves from one side), a far-field
-    relation independent of the near-field Green's-theorem form (sway and heave within
-    0.5 % below the box's first irregular frequency, 3 % above it; roll within 1.5 %)."""
+    relation independent of the near-field Green's-theorem form: sway and heave within 0.5 %
+    up to the box's first irregular frequency (1.35 rad/s; measured <= 0.2 %), roll within
+    1.5 % (its damping is small: measured 1.2 %). Above it see the convergence test in
+    ``tests/sections/test_frank.py``."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", sk.MethodRangeWarning)
         ship = sk.library.box(100.0, 20.0, 8.0, kg=7.0, radii=(7.0, 25.0, 25.0))
-        w = np.array([0.4, 0.6, 0.8, 1.0, 1.3, 1.6])
+        w = np.array([0.4, 0.6, 0.8, 1.0, 1.3])
         p = build_problem(ship, w, [90.0], [0.0], section_method="frank", body_operator=True)
     ds = hull_pressures(p, np.zeros((*p.w_eff.shape, 6), complex))
     ds["exciting"] = ds.incident + ds.diffraction
@@ -142,8 +153,7 @@ def test_diffraction_pressure_obeys_the_haskind_newman_far_field_relation():
     force = integrated_forces(ds, p, "exciting")[0, 0, :, mid]  # (n_w, 3)
     damping = p.b[mid, 0, 0]
     ratio = np.abs(force) ** 2 / (ship.rho * ship.g**2 * np.diagonal(damping, 0, 1, 2) / w[:, None])
-    assert np.all(np.abs(ratio[:5, :2] - 1) < 0.005)
-    assert np.all(np.abs(ratio[:, :2] - 1) < 0.03)
+    assert np.all(np.abs(ratio[:, :2] - 1) < 0.005)
     assert np.all(np.abs(ratio[:, 2] - 1) < 0.015)
 
 

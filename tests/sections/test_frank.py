@@ -572,11 +572,15 @@ def test_body_operator_gives_the_radiation_potentials_and_is_conjugated_for_nega
         phi = np.einsum("swij,sj->swi", c.operator[:, :, parity], normal)
         assert np.allclose(phi, c.potential[:, :, mode], rtol=0, atol=1e-12)
     db = SectionDatabase.build([0.0], [section], [0.8, 1.5, 2.5], operator=True)
-    v = np.stack([n_z, n_z], axis=1)[:, None]  # heave on both sides, (1, 1, 2, P)
-    plus = db.body_potentials(np.array([1.2]), v)
-    minus = db.body_potentials(np.array([-1.2]), v)
-    assert np.allclose(minus, np.conj(plus))
+    heave = np.stack([n_z, n_z], axis=1)[:, None]  # on both sides, (1, 1, 2, P)
+    plus = db.body_potentials(np.array([1.2]), heave)
     assert np.allclose(plus[:, 0, 0], db.potentials_at(np.array([1.2]))[:, 0, 1])
+    rng = np.random.default_rng(1)
+    v = rng.normal(size=heave.shape) + 1j * rng.normal(size=heave.shape)  # complex, any side
+    # at -w the physical solution of the complex condition v is conj(Q(|w|) conj(v))
+    expected = np.conj(db.body_potentials(np.array([1.2]), np.conj(v)))
+    assert np.allclose(db.body_potentials(np.array([-1.2]), v), expected)
+    assert not np.allclose(expected, np.conj(db.body_potentials(np.array([1.2]), v)))
 
 
 def test_submerged_circle_has_equal_heave_and_sway_coefficients():
@@ -618,3 +622,39 @@ def test_a_bulb_section_is_solved_as_a_submerged_section():
     assert np.allclose(c.damping, closed.damping)
     box = Section(np.array([0.0, 1.0, 1.0]), np.array([0.0, 0.0, 3.0]), waterline=3.0)
     assert np.all(solve_contours([box, bulb], w, "lewis").added_mass[1] == 0)
+
+
+def test_diffraction_by_the_body_operator_converges_to_the_haskind_newman_relation():
+    """Box B/T = 2.5 in beam seas, fixed, up to 1.35 times its first irregular frequency:
+    the exciting force ``X_j`` of the incident wave and the diffraction potential (the body
+    operator applied to ``-dphi0/dn``) against ``|X_j|^2 = rho g^2 b_jj / w``. The heave
+    error grows with ``K`` times the panel length and falls like ``1/n^2`` (measured at
+    1.8 rad/s: 9.5 %, 2.8 %, 0.74 % with 32, 64, 128 panels)."""
+    rho, g = 1025.0, 9.81
+    y, z = np.array([[0.0, 10.0, 10.0]]), np.array([[-8.0, -8.0, 0.0]])
+    w = np.array([0.4, 1.0, 1.45, 1.8])
+    k = w**2 / g
+    errors = []
+    for n in (32, 64, 128):
+        c = solve_frank(y, z, w, rho, g, n_panels=n, operator=True)
+        ym, zm = c.panel_y[0], c.panel_z[0]
+        dy, dz = np.diff(c.node_y[0]), np.diff(c.node_z[0])
+        length = np.hypot(dy, dz)
+        ny, nz = dz / length, -dy / length
+        port = np.exp(k[:, None] * (zm - 1j * ym))  # exp(kz - iky): waves from starboard
+        starboard = np.exp(k[:, None] * (zm + 1j * ym))
+        vp = -1j * w[:, None] * (nz - 1j * ny) * port
+        vs = -1j * w[:, None] * (nz + 1j * ny) * starboard
+        even = np.einsum("wij,wj->wi", c.operator[0, :, 0], (vp + vs) / 2)
+        odd = np.einsum("wij,wj->wi", c.operator[0, :, 1], (vp - vs) / 2)
+        pp = rho * g * port - rho * 1j * w[:, None] * (even + odd)
+        ps = rho * g * starboard - rho * 1j * w[:, None] * (even - odd)
+        force = np.stack([-np.sum((pp - ps) * ny * length, 1),
+                          -np.sum((pp + ps) * nz * length, 1)], -1)
+        b = np.stack([c.damping[0, :, 0, 0], c.damping[0, :, 1, 1]], -1)
+        errors.append(np.abs(np.abs(force) ** 2 / (rho * g**2 * b / w[:, None]) - 1))
+    errors = np.array(errors)  # (n, w, mode)
+    assert np.all(errors[:, :2] < 0.005)  # below the irregular frequency, any n
+    assert np.all(errors[2] < 0.01)  # 128 panels: within 1 % everywhere
+    assert np.all(errors[2, 2:, 1] < errors[1, 2:, 1] / 2.5)  # converging like 1/n^2
+    assert np.all(errors[1, 2:, 1] < errors[0, 2:, 1] / 2.5)

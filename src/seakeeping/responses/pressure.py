@@ -71,6 +71,24 @@ def diffraction_potentials(p) -> tuple[np.ndarray, np.ndarray]:  # noqa: ANN001 
     return p.database.body_potentials(p.w_eff, velocity), velocity
 
 
+def radiation_potentials(p, rao: np.ndarray) -> tuple[np.ndarray, np.ndarray]:  # noqa: ANN001
+    """Radiation potential of the motions ``rao`` ``(*C, 6)`` at the panel midpoints and its
+    body condition, ``(n_x, *C, 2, P)`` (sides port, starboard): ``sum_j psi_j v_j`` with the
+    section velocities ``v_j`` (module docstring) and ``dphi/dn = sum_j n_j v_j``."""
+    y, z, n_y, n_z = _panel_geometry(p)
+    eta = np.moveaxis(rao, -1, 0)
+    w, U = p.w_eff, p.speed[:, None, None]
+    xs = p.x.reshape((-1, 1, 1, 1))
+    v = np.stack([1j * w * (eta[1] + xs * eta[5]) - U * eta[5],
+                  1j * w * (eta[2] - xs * eta[4]) + U * eta[4],
+                  1j * w * eta[3] + 0 * xs], axis=-1)  # (n_x, *C, 3)
+    parity = np.stack([np.ones(3), PARITY])  # (side, mode): port as solved, starboard mirrored
+    pot = p.database.potentials_at(w)[..., None, :] * parity.T[:, :, None]  # (.., 3, 2, P)
+    normals = np.stack([n_y, n_z, y * n_z - z * n_y], axis=-1)[:, None] * parity[None, :, None]
+    return (np.einsum("x...jsp,x...j->x...sp", pot, v),
+            np.einsum("xspj,x...j->x...sp", normals, v))
+
+
 def _girth_interpolation(frac: np.ndarray, at: np.ndarray) -> np.ndarray:
     """``(P, P)`` matrix taking values at the girth fractions ``frac`` of one contour's
     midpoints to the fractions ``at`` (linear, held beyond the end midpoints)."""
@@ -85,31 +103,42 @@ def _girth_interpolation(frac: np.ndarray, at: np.ndarray) -> np.ndarray:
     return out
 
 
+def _station_runs(p) -> list[np.ndarray]:  # noqa: ANN001 - StripProblem
+    """Runs of consecutive wet stations of one kind (surface-piercing or submerged)."""
+    c = p.database.coefficients
+    size = np.maximum(c.node_y.max(axis=1), -c.node_z.min(axis=1))
+    kind = np.where(p.database.wet, 1 + (c.node_y[:, -1] <= 1e-9 * size), 0)
+    edges = np.flatnonzero(np.diff(kind)) + 1
+    return [r for r in np.split(np.arange(kind.size), edges) if kind[r[0]] > 0]
+
+
 def _x_derivative(p, phi: np.ndarray, dphi_dn: np.ndarray) -> np.ndarray:  # noqa: ANN001
     """``d phi / d x`` at a fixed point ``(y, z)`` on the contours, ``(n_x, *C, 2, P)``.
 
     First the derivative along the hull at a fixed girth fraction: central differences of
-    the neighbouring wet stations' values interpolated to each midpoint's fraction of the
-    girth (one-sided at the ends of the wet part). Then less the part that comes from the
-    contour moving with ``x``: ``grad phi . dr/dx`` with ``r = (y, z)`` the point at that
-    fraction, ``grad phi`` from the tangential derivative along the contour and the normal
-    one ``dphi_dn`` (the body condition). Zero at dry stations.
+    the neighbouring stations' values interpolated to each midpoint's fraction of the girth,
+    within each run of wet stations of one kind (surface-piercing, or submerged like a bulb
+    forward of the stem: a girth does not map onto the other kind), one-sided at the ends of
+    a run and zero for a run of one station. Then less the part that comes from the contour
+    moving with ``x``: ``grad phi . dr/dx`` with ``r = (y, z)`` the point at that fraction,
+    ``grad phi`` from the tangential derivative along the contour and the normal one
+    ``dphi_dn`` (the body condition). Zero at dry stations.
     """
     y, z, n_y, n_z = _panel_geometry(p)
     c = p.database.coefficients
     lengths = np.hypot(np.diff(c.node_y, axis=1), np.diff(c.node_z, axis=1))
     s = np.cumsum(lengths, axis=1) - 0.5 * lengths  # arc length at the midpoints
-    wet = np.flatnonzero(p.database.wet)
     frac = s / np.where(s[:, -1:] > 0, s[:, -1:] + 0.5 * lengths[:, -1:], 1.0)
     fields = [y, z, phi]
     d_x = [np.zeros_like(f) for f in fields]
-    for n, i in enumerate(wet):  # geometry-sized work per station; the fields are vectorised
-        lo, hi = wet[max(n - 1, 0)], wet[min(n + 1, wet.size - 1)]
-        to_lo = _girth_interpolation(frac[lo], frac[i])
-        to_hi = _girth_interpolation(frac[hi], frac[i])
-        dx = p.x[hi] - p.x[lo]
-        for f, out in zip(fields, d_x, strict=True):
-            out[i] = (f[hi] @ to_hi.T - f[lo] @ to_lo.T) / dx
+    for run in _station_runs(p):
+        for n, i in enumerate(run if run.size > 1 else []):
+            lo, hi = run[max(n - 1, 0)], run[min(n + 1, run.size - 1)]
+            to_lo = _girth_interpolation(frac[lo], frac[i])
+            to_hi = _girth_interpolation(frac[hi], frac[i])
+            dx = p.x[hi] - p.x[lo]
+            for f, out in zip(fields, d_x, strict=True):  # the fields are vectorised
+                out[i] = (f[hi] @ to_hi.T - f[lo] @ to_lo.T) / dx
     y_x, z_x, phi_x = d_x
     along_t = -n_z * y_x + n_y * z_x  # tangent (keel -> waterline) and normal parts of dr/dx
     along_n = n_y * y_x + n_z * z_x
@@ -137,20 +166,13 @@ def hull_pressures(p, rao: np.ndarray) -> xr.Dataset:  # noqa: ANN001 - StripPro
         raise ValueError("hull pressures need the Frank section method with body_operator=True")
     ship = p.ship
     rho, g = ship.rho, ship.g
-    y, z, n_y, n_z = _panel_geometry(p)
+    y, z, _, _ = _panel_geometry(p)
     eta = np.moveaxis(rao, -1, 0)
     w = p.w_eff
     U = p.speed[:, None, None]
     xs = p.x.reshape((-1, 1, 1, 1))
-    v = np.stack([1j * w * (eta[1] + xs * eta[5]) - U * eta[5],
-                  1j * w * (eta[2] - xs * eta[4]) + U * eta[4],
-                  1j * w * eta[3] + 0 * xs], axis=-1)  # (n_x, *C, 3)
-    pot = p.database.potentials_at(w)  # (n_x, *C, 3, P), port side
-    pot = np.stack([pot, pot * PARITY[:, None]], axis=-2)  # (n_x, *C, 3, 2, P)
-    phi_r = np.einsum("x...jsp,x...j->x...sp", pot, v)
-    normals = np.stack([n_y, n_z, y * n_z - z * n_y], axis=-1)[:, None] * np.stack(
-        [PARITY, np.ones(3)])[None, :, None, :]  # (n_x, 2, P, 3): both sides
-    dphi_r = _x_derivative(p, phi_r, np.einsum("xspj,x...j->x...sp", normals, v))
+    phi_r, dn_r = radiation_potentials(p, rao)
+    dphi_r = _x_derivative(p, phi_r, dn_r)
     phi_d, dn_d = diffraction_potentials(p)
     cos_mu = np.cos(np.radians(p.heading))
     ikc = (1j * p.k[None, None, :] * cos_mu[None, :, None])[..., None, None]
@@ -179,7 +201,8 @@ def hull_pressures(p, rao: np.ndarray) -> xr.Dataset:  # noqa: ANN001 - StripPro
         coords={"side": ["port", "starboard"], "x": ("station", p.x),
                 "panel_y": (("station", "panel"), y), "panel_z": (("station", "panel"), z),
                 "forward_speed": p.speed, "heading": p.heading, "omega": p.omega},
-        attrs={**ATTRS, "units": "Pa per m of wave amplitude", "theory": "stf", "rho": rho,
+        attrs={**ATTRS, "units": "Pa per m of wave amplitude", "rho": rho,
+               "theory": f"potentials of STF; motions by {p.theory}",
                "g": g, "ship": ship.name,
                "waterline": "linear: on the mean wetted contour up to the calm waterline"},
     ).transpose("forward_speed", "heading", "omega", "station", "side", "panel")

@@ -71,11 +71,16 @@ def solve_contours(
 
 def _immersed(sections: Sequence[Section], method: str) -> np.ndarray:
     """Sections the method solves: immersed with a waterline breadth, or for Frank also
-    submerged ones (a bulb forward of the stem: breadth below the waterline only)."""
-    def breadth(s: Section) -> float:
-        return float(np.max(s.wetted()[0])) if method == "frank" else s.beam()
+    submerged ones (a bulb forward of the stem: breadth below the waterline only); breadth,
+    draft and area relative to the section's size as in ``frank._degenerate``."""
+    def solvable(s: Section) -> bool:
+        breadth = 2 * float(np.max(s.wetted()[0])) if method == "frank" else s.beam()
+        draft = s.draft()
+        size = max(breadth / 2, draft)
+        return size > 0 and breadth / 2 > 1e-6 * size and draft > 1e-6 * size and (
+            s.area() / 2 > 1e-6 * size**2)
 
-    return np.array([s.area() > 0 and breadth(s) > 0 and s.draft() > 0 for s in sections])
+    return np.array([solvable(s) for s in sections])
 
 
 def _cut_at_centreplane(y: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -255,10 +255,11 @@ def _degenerate(y: np.ndarray, z: np.ndarray) -> np.ndarray:
 
 
 def submerged_sections(y: np.ndarray, z: np.ndarray) -> np.ndarray:
-    """Which half contours end on the centreplane below the waterline (no waterline breadth:
-    a bulb forward of the stem); they have no irregular frequencies and need no lid."""
+    """Which half contours end on the centreplane (no waterline breadth: a bulb forward of
+    the stem, below the waterline or just touching it); they need no lid (no interior
+    free surface, no irregular frequencies)."""
     size = np.maximum(y.max(axis=1), -z.min(axis=1))
-    return (y[:, -1] <= 1e-9 * size) & (z[:, -1] < -1e-9 * size)
+    return y[:, -1] <= 1e-9 * size
 
 
 def _far_field(node_y: np.ndarray, node_z: np.ndarray, kappa: np.ndarray, sigma: np.ndarray,
