@@ -36,6 +36,7 @@ import numpy as np
 import xarray as xr
 
 from ..conventions import ATTRS
+from ..errors import InputError
 from ..strip.excitation import PanelQuadrature
 from ..strip.radiation import trapezoid_weights
 
@@ -163,7 +164,9 @@ def hull_pressures(p, rao: np.ndarray) -> xr.Dataset:  # noqa: ANN001 - StripPro
     """
     c = p.database.coefficients
     if getattr(c, "operator", None) is None:
-        raise ValueError("hull pressures need the Frank section method with body_operator=True")
+        raise InputError("body_operator", "hull pressures need the Frank section database "
+                         "with its body operator: build_problem(..., section_method='frank', "
+                         "body_operator=True), as seakeeping.analysis.pressures does")
     ship = p.ship
     rho, g = ship.rho, ship.g
     y, z, _, _ = _panel_geometry(p)
