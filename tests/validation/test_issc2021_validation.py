@@ -49,11 +49,14 @@ Froude-Krylov moment: |F5| 10349 vs 7622 N m/m at run 179), A55 is 34 % low and 
 high (the 3D pitch pressure is not -x times the heave pressure over a hull one wavelength
 long). Linear 3D itself over-predicts pitch, by +10.0 % (run 179) and +9.2 % (run 123), and
 gives 14-30 % less VBM than ours in a like-for-like force balance; so only part of the
-excess is strip theory's, and no linear model meets the pitch figure with margin. The
-benchmark's own HydroStar++ example (``Example/example_<ID>.dat``: 0.44 and 0.0171 at
-lambda/L = 1) is peak-to-peak over one period of a nonlinear record, not a first harmonic.
-The VBM gauge's height is not given either (the axial force times its lever changes the
-moment).
+excess is strip theory's, and no linear model meets the pitch figure with margin.
+Nonlinearity at run 179 does not explain the rest either: extrapolated linearly to zero
+steepness over the five lambda/L = 1 runs (H/lambda 0.021-0.105; all five, or the three
+lowest), the measured first harmonics are heave 0.178-0.181 (ours 0.179), pitch 0.442-0.446
+(ours +11-12 %) and VBM 0.0162-0.0177 (ours +12-22 %). The benchmark's own HydroStar++
+example (``Example/example_<ID>.dat``: 0.44 and 0.0171 at lambda/L = 1) is peak-to-peak over
+one period of a nonlinear record, not a first harmonic. The VBM gauge's height is not given
+either (the axial force times its lever changes the moment).
 """
 from __future__ import annotations
 
