@@ -15,7 +15,7 @@ from seakeeping.responses.pressure import (
     integrated_forces,
     radiation_potentials,
 )
-from seakeeping.strip.radiation import trapezoid_weights
+from seakeeping.strip.radiation import section_velocities, trapezoid_weights
 
 SPEEDS = [0.0, 5.0, 10.0]
 
@@ -46,9 +46,8 @@ def test_pressures_integrate_to_the_sectional_forces(problem):
     ds["strip"] = ds.incident + ds.diffraction + ds.radiation + ds.hydrostatic
     forces = integrated_forces(ds, p, "strip")  # (*C, n_x, 3)
     eta = np.moveaxis(rao, -1, 0)
-    w, U, xs = p.w_eff, p.speed[:, None, None], p.x.reshape((-1, 1, 1, 1))
-    v = np.stack([1j * w * (eta[1] + xs * eta[5]) - U * eta[5],
-                  1j * w * (eta[2] - xs * eta[4]) + U * eta[4], 1j * w * eta[3] + 0 * xs], -1)
+    w, xs = p.w_eff, p.x.reshape((-1, 1, 1, 1))
+    v = section_velocities(p.x, w, p.speed[:, None, None], rao)
     radiation = -np.einsum("...jk,...k->...j", 1j * w[..., None, None] * p.a + p.b, v)
     e = p.wave_phase[..., None]
     fk, h = (p.fk * e)[..., 1:4], p.h * e

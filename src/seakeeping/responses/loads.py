@@ -18,7 +18,7 @@ import numpy as np
 
 from ..hull.mass import MassDistribution
 from ..strip.excitation import incident_momentum
-from ..strip.radiation import HEAVE, ROLL, SWAY, trapezoid_weights
+from ..strip.radiation import HEAVE, ROLL, SWAY, section_velocities, trapezoid_weights
 from ..strip.restoring import buoyancy_scale, strip_properties
 
 
@@ -90,9 +90,7 @@ def station_densities(p, rao: np.ndarray, roll_damping=None  # noqa: ANN001
     eta = np.moveaxis(rao, -1, 0)  # (6, *C)
     iw = 1j * w
     xs = x.reshape((-1, 1, 1, 1))
-    v = np.stack([iw * (eta[1] + xs * eta[5]) - U * eta[5],
-                  iw * (eta[2] - xs * eta[4]) + U * eta[4],
-                  iw * eta[3] + 0 * xs], axis=-1)  # 2D section velocities (n_x, *C, 3)
+    v = section_velocities(x, w, U, rao)  # (n_x, *C, 3)
     imp = iw[..., None, None] * p.a + p.b
     e = p.wave_phase
     fk = p.fk * e[..., None]

@@ -38,7 +38,7 @@ import xarray as xr
 from ..conventions import ATTRS
 from ..errors import InputError
 from ..strip.excitation import PanelQuadrature
-from ..strip.radiation import trapezoid_weights
+from ..strip.radiation import section_velocities, trapezoid_weights
 
 PARITY = np.array([-1.0, 1.0, -1.0])  # sway, heave, roll potentials under y -> -y
 SIDE = np.array([1.0, -1.0])  # port, starboard
@@ -77,12 +77,8 @@ def radiation_potentials(p, rao: np.ndarray) -> tuple[np.ndarray, np.ndarray]:  
     body condition, ``(n_x, *C, 2, P)`` (sides port, starboard): ``sum_j psi_j v_j`` with the
     section velocities ``v_j`` (module docstring) and ``dphi/dn = sum_j n_j v_j``."""
     y, z, n_y, n_z = _panel_geometry(p)
-    eta = np.moveaxis(rao, -1, 0)
-    w, U = p.w_eff, p.speed[:, None, None]
-    xs = p.x.reshape((-1, 1, 1, 1))
-    v = np.stack([1j * w * (eta[1] + xs * eta[5]) - U * eta[5],
-                  1j * w * (eta[2] - xs * eta[4]) + U * eta[4],
-                  1j * w * eta[3] + 0 * xs], axis=-1)  # (n_x, *C, 3)
+    w = p.w_eff
+    v = section_velocities(p.x, w, p.speed[:, None, None], rao)  # (n_x, *C, 3)
     parity = np.stack([np.ones(3), PARITY])  # (side, mode): port as solved, starboard mirrored
     pot = p.database.potentials_at(w)[..., None, :] * parity.T[:, :, None]  # (.., 3, 2, P)
     normals = np.stack([n_y, n_z, y * n_z - z * n_y], axis=-1)[:, None] * parity[None, :, None]

@@ -28,6 +28,24 @@ def trapezoid_weights(x: np.ndarray) -> np.ndarray:
     return w
 
 
+def section_velocities(x: np.ndarray, w: np.ndarray, U: np.ndarray, rao: np.ndarray) -> np.ndarray:
+    """Normal-velocity amplitudes of the sections in the 2D modes (sway, heave, roll) for the
+    rigid-body motions ``rao`` ``(*C, 6)``, ``(n_x, *C, 3)`` (STF 1970 eqs. 10-13: the
+    stream ``U`` over a section rotated in yaw or pitch adds to its velocity)::
+
+        v_sway = i w (eta2 + x eta6) - U eta6,   v_heave = i w (eta3 - x eta5) + U eta5,
+        v_roll = i w eta4
+
+    ``w`` the encounter frequency and ``U`` broadcast against ``C``.
+    """
+    eta = np.moveaxis(rao, -1, 0)
+    xs = x.reshape((-1,) + (1,) * (rao.ndim - 1))
+    iw = 1j * w
+    return np.stack([iw * (eta[1] + xs * eta[5]) - U * eta[5],
+                     iw * (eta[2] - xs * eta[4]) + U * eta[4],
+                     iw * eta[3] + 0 * xs], axis=-1)
+
+
 @dataclass(frozen=True)
 class StripIntegrals:
     """Moments of the sectional coefficients along the hull and their values at the aft end.
