@@ -11,7 +11,7 @@ from ..conventions import ATTRS, RHO_SEA, SECTION_MODES, G
 from ..errors import InputError
 from ..hull.section import Section
 from ..hull.ship import Ship
-from .result import SectionCoefficients
+from .result import SectionCoefficients, placed
 
 METHODS: tuple[str, ...] = ("frank", "lewis", "close-fit")
 FRANK_BLOCK = 8
@@ -66,7 +66,7 @@ def solve_contours(
     result = _solve_wet(wet_sections, w, method, rho, g, operator)
     if np.all(wet):
         return result
-    return _scatter(result, wet)
+    return placed([result], [wet])
 
 
 def _immersed(sections: Sequence[Section], method: str) -> np.ndarray:
@@ -133,18 +133,6 @@ def _concatenate(parts: list[SectionCoefficients]) -> SectionCoefficients:
         if isinstance(value, np.ndarray) and f.name != "omega":
             joined[f.name] = np.concatenate([getattr(p, f.name) for p in parts])
     return replace(first, **joined)
-
-
-def _scatter(c: SectionCoefficients, wet: np.ndarray) -> SectionCoefficients:
-    """The coefficients of the wet sections placed among zeros for the dry ones."""
-    placed = {}
-    for f in fields(c):
-        value = getattr(c, f.name)
-        if isinstance(value, np.ndarray) and f.name != "omega":
-            out = np.zeros((wet.size, *value.shape[1:]), dtype=value.dtype)
-            out[wet] = value
-            placed[f.name] = out
-    return replace(c, **placed)
 
 
 def _dataset(sec: Section, c: SectionCoefficients, index: int, rho: float) -> xr.Dataset:

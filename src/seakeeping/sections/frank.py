@@ -35,14 +35,14 @@ scaled by ``max(B/2, T)`` before solving.
 from __future__ import annotations
 
 import warnings
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass
 
 import numpy as np
 
 from ..errors import InputError, MethodRangeWarning
 from .green import rankine_panel_influence, wave_panel_influence
 from .irregular import lid_damping, lid_nodes, lid_rows, lid_taper
-from .result import SectionCoefficients
+from .result import SectionCoefficients, placed
 
 DEFAULT_PANELS = 32
 """Default number of panels on the wetted half contour."""
@@ -320,7 +320,7 @@ def solve_frank(
         if not np.all(submerged):  # two batches: with and without the lid
             parts = [solve_frank(y[m], z[m], omega, rho, g, n_panels, lid, n_lid, operator)
                      for m, lid in ((~submerged, True), (submerged, False))]
-            return _interleave(parts, submerged)
+            return placed(parts, [~submerged, submerged])
         remove_irregular = False
     dry = _degenerate(y, z)
     panels = panelize(y, z, n_panels)
@@ -408,19 +408,6 @@ def solve_frank(
         operator=None if body_operator is None else np.where(
             mask4[..., None], body_operator * scale[:, None, None, None, None], 0.0),
     )
-
-
-def _interleave(parts: list[FrankCoefficients], second: np.ndarray) -> FrankCoefficients:
-    """Two batches' results (``second`` marks the sections of ``parts[1]``) in input order."""
-    first = parts[0]
-    joined = {}
-    for f in fields(first):
-        a, b = getattr(first, f.name), getattr(parts[1], f.name)
-        if isinstance(a, np.ndarray) and f.name != "omega":
-            out = np.empty((second.size, *a.shape[1:]), dtype=np.result_type(a, b))
-            out[~second], out[second] = a, b
-            joined[f.name] = out
-    return replace(first, **joined)
 
 
 def _body_operator(matrix: np.ndarray, pot_body: np.ndarray, pot_rankine: np.ndarray,

@@ -11,7 +11,7 @@ to a motion ``Re{x_k exp(i w t)}`` is ``F_j = -(-w^2 a_jk + i w b_jk) x_k``.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
@@ -48,3 +48,19 @@ class SectionCoefficients:
     panel_y: np.ndarray | None = None
     panel_z: np.ndarray | None = None
     potential: np.ndarray | None = None
+
+
+def placed(parts: list[SectionCoefficients], masks: list[np.ndarray]) -> SectionCoefficients:
+    """Results of batches of sections put together: the sections of ``parts[i]`` where
+    ``masks[i]`` (boolean, all of one length) is true, zeros where no mask is."""
+    first = parts[0]
+    joined = {}
+    for f in fields(first):
+        values = [getattr(part, f.name) for part in parts]
+        if isinstance(values[0], np.ndarray) and f.name != "omega":
+            out = np.zeros((masks[0].size, *values[0].shape[1:]),
+                           dtype=np.result_type(*values))
+            for mask, value in zip(masks, values, strict=True):
+                out[mask] = value
+            joined[f.name] = out
+    return replace(first, **joined)
